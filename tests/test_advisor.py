@@ -7,10 +7,12 @@
   optimisation (``worst_case.form``, 6-D with angular accelerations);
 * spectra: the Welch variance against the window's own variance and the frequency-domain
   m0 of the simulated condition (within its chi^2 interval);
-* calibration: forecasts over many windows of long simulated records against what the
-  exact loads do in the following exposure windows (Brier score, reliability);
+* calibration: forecasts over many conditions drawn from a climate against what the
+  equilibrium history does in the following exposure (Brier score, Spiegelhalter's Z,
+  reliability; a forecast 3 times off fails the same test);
 * change of sea: the bundled SS5 -> SS6 record is picked up within 6 min;
-* the steady advisory's rate against the time-domain count of the same condition;
+* the steady advisory's rate against the time-domain count of the same condition, and
+  its probability against the study engine's verdicts over the exposures;
 * bad, late and duplicated samples are skipped; the CLI's bad input is one line, exit 2.
 """
 
@@ -151,45 +153,98 @@ def test_welch_variance_matches_record_and_frequency_domain(setup):
 # ----------------------------------------------------------------------------- calibration
 @pytest.fixture(scope="module")
 def calibration(setup):
-    """Forecasts every 10 min from 20-min windows of 5 x 3 h (Hs 3.5-6 m), against the
-    exact loads' envelope crossings in the following 10 min."""
-    p, o, counts = [], [], []
-    conditions = [(3.5, 10.2), (4.5, 11.7), (5.0, 12.4), (5.5, 13.0), (6.0, 13.5)]
-    for k, (hs, tp) in enumerate(conditions):
-        rec = _record(setup, hs, tp, 3.0, seed=400 + k)
-        u = setup["surface"].utilisation(rec.load)[0]
-        inside = u >= 1.0
-        ev = rec.motion.t[inside & ~np.r_[False, inside[:-1]]]
-        tt, fcs = v.forecast_series(
-            setup["surface"], rec.samples, setup["mru"], setup["com"], 10.0, exposure_s=600.0
-        )
-        p += [f.main().probability for f in fcs]
-        o += list(v.outcomes(ev, tt, 600.0))
-        counts.append((len(ev), np.mean([f.main().rate_per_hour for f in fcs]) * 3))
-    return np.array(p), np.array(o), counts
+    """150 forecasts, each on its own condition of the default climate (Hs 3-8 m
+    log-uniform, encounter 45-135 deg, 15 kn): 20-min window, 10-min exposure, the truth
+    the equilibrium history from rest over the exposure (validation module docstring)."""
+    return v.climate_calibration(
+        setup["model"],
+        setup["surface"],
+        setup["rao"],
+        mru_position=setup["mru"],
+        centre_of_mass=setup["com"],
+        n=150,
+        seed=11,
+    )
 
 
 def test_forecasts_are_calibrated(calibration):
-    """Spiegelhalter's Z (the Brier score's departure from its value under calibration)
-    within +-2.5, the Brier score no worse than the in-sample climatological forecast's,
-    and in every bin of the reliability table the observed frequency within 3 binomial
-    standard errors (+0.05) of the mean forecast."""
-    p, o, _ = calibration
+    """Against what the study engine's equilibrium history does in the exposure:
+    Spiegelhalter's Z within +-2.5, the Brier score below the climatological forecast's,
+    every reliability bin within 3 binomial standard errors (+0.05), no flagged step. The
+    same outcomes reject a forecast whose rate is 3 times too high or too low (|Z| > 2.5),
+    and the exact loads' envelope crossings agree with the history's verdicts."""
+    cs = calibration
+    p, o = cs.probability, cs.from_rest.astype(float)
+    assert cs.flagged_steps == 0
     bs, clim = v.brier_score(p, o)
     z = v.spiegelhalter_z(p, o)
     print("Brier", bs, "climatology", clim, "Z", z, v.reliability_table(p, o))
     assert abs(z) < 2.5, z
-    assert bs < clim, (bs, clim)
+    assert bs < 0.8 * clim, (bs, clim)
     for lo, hi, n, mp, freq, se in v.reliability_table(p, o):
         assert abs(freq - mp) < 3 * se + 0.05, (lo, hi, n, mp, freq)
+    for factor in (3.0, 1.0 / 3.0):
+        wrong = -np.expm1(factor * np.log1p(-p))
+        assert abs(v.spiegelhalter_z(wrong, o)) > 2.5, factor
+    assert np.mean(cs.crossing == cs.from_rest) > 0.95
 
 
-def test_steady_rate_agrees_with_time_domain_count(calibration):
-    """Per condition (3 h), the forecasts' mean expected number of MIIs against the count
-    of envelope crossings of the exact loads: within Poisson scatter (3 sigma) plus 30 %."""
-    _, _, counts = calibration
-    for n, expected in counts:
-        assert abs(n - expected) < 3 * math.sqrt(max(expected, 1.0)) + 0.3 * expected, counts
+@pytest.fixture(scope="module")
+def steady(setup):
+    """SS6 beam seas, 6 h: forecasts every 10 min (20-min windows) with the envelope
+    crossings and the from-rest histories of the following 10 min."""
+    rec = _record(setup, *SS6, 6.0, seed=400)
+    u = setup["surface"].utilisation(rec.load)[0]
+    inside = u >= 1.0
+    crossings = rec.motion.t[inside & ~np.r_[False, inside[:-1]]]
+    tt, fcs = v.forecast_series(
+        setup["surface"], rec.samples, setup["mru"], setup["com"], 10.0, exposure_s=600.0
+    )
+    fs, m = 10.0, rec.motion
+    outcome, flagged = [], 0
+    for t in tt:
+        i0 = int(round(t * fs)) + 1
+        w = slice(i0, min(i0 + 6000, len(m.t)))
+        mii, known = v.mii_states(
+            setup["model"],
+            rec.load[w],
+            rec.angular_acceleration[w],
+            m.displacement[w, 3],
+            m.displacement[w, 4],
+            1 / fs,
+        )
+        outcome.append(bool(mii.any()))
+        flagged += int(np.sum(~known))
+    keep = tt + 600.0 <= m.t[-1]
+    return {
+        "crossings": crossings,
+        "times": tt,
+        "forecasts": fcs,
+        "from_rest": np.array(outcome)[keep],
+        "p": np.array([f.main().probability for f in fcs])[keep],
+        "flagged": flagged,
+    }
+
+
+def test_steady_rate_agrees_with_time_domain_count(steady):
+    """The forecasts' mean expected number of envelope crossings over the 6 h against
+    the count of the exact loads: within Poisson scatter (3 sigma) plus 30 %."""
+    n = len(steady["crossings"])
+    expected = np.mean([f.main().rate_per_hour for f in steady["forecasts"]]) * 6.0
+    assert abs(n - expected) < 3 * math.sqrt(max(expected, 1.0)) + 0.3 * expected, (n, expected)
+
+
+def test_steady_advisory_agrees_with_the_study_result(steady):
+    """The advisory's mean P(MII in 10 min) at the steady condition within the 95 %
+    (Clopper-Pearson) interval of the study engine's verdicts over the exposures (the
+    equilibrium history from rest at the start of each)."""
+    o, p = steady["from_rest"], steady["p"]
+    assert steady["flagged"] == 0
+    k, n = int(o.sum()), len(o)
+    lo = stats.beta.ppf(0.025, k, n - k + 1) if k > 0 else 0.0
+    hi = stats.beta.ppf(0.975, k + 1, n - k) if k < n else 1.0
+    print("advisory", p.mean(), "study", k, "/", n, (lo, hi))
+    assert lo <= p.mean() <= hi, (p.mean(), k, n, lo, hi)
 
 
 # ----------------------------------------------------------------------------- change

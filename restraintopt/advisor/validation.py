@@ -10,10 +10,29 @@ equilibrium history of the configuration (``EquilibriumModel.solve_history``) an
 MII events (``limits.record_miis``, entries into an MII state).
 
 Calibration over many windows: each forecast (made from the window up to t) predicts
-p = P(>= 1 MII in (t, t + T]); the outcome o is whether an MII event started there.
+p = P(>= 1 MII in (t, t + T]); the outcome o is whether an MII happened there.
 The Brier score is mean (p - o)^2; its reference is the climatological forecast (the
 observed frequency); the reliability table bins the forecasts and compares each bin's
 mean p with its observed frequency (with the binomial standard error).
+
+**Which conditions.** A forecast made from a finite window is calibrated over a
+*population* of conditions, not within one: in a single steady sea every window's
+outcome has the same chance, so any forecast that follows its window's statistics looks
+too high after a rough window and too low after a calm one. The forecast's predictive
+average over the window's chi^2 variance law (``advisor.forecast``, 4) is the Bayesian
+predictive under a prior flat in log-variance, so it is calibrated over conditions spread
+widely in log Hs. :func:`climate_calibration` therefore draws each forecast's condition
+afresh from a stated :class:`Climate` (Hs log-uniform, encounter angle uniform, the most
+probable Tp), one independent record per forecast.
+
+**What actually happens.** The outcome is the study engine's verdict: the equilibrium
+history of the configuration (``EquilibriumModel.solve_history``, ``limits.record_miis``)
+along the exposure's true loads, started from rest at the start of the exposure -- the
+aircraft moved into place, its tyres unstrained. The exact loads' crossings of the
+envelope are kept beside it, and, optionally, the history carried on from the start of
+the record ("bedded in": the tyres carry the slip of the window's motion), which for
+friction criteria sees fewer MIIs (shakedown: a patch that has slipped sits where the next
+load of the same side strains it less).
 """
 
 from __future__ import annotations
@@ -31,7 +50,10 @@ DEFAULT_NOISE = MruNoise()
 """The simulated MRU's sensor noise (``MruNoise`` defaults)."""
 
 __all__ = [
+    "CalibrationSet",
+    "Climate",
     "SimulatedRecord",
+    "climate_calibration",
     "brier_score",
     "mii_event_times",
     "outcomes",
@@ -135,20 +157,36 @@ ENVELOPE_MIIS = ("toppling", "sliding", "aircraft_loads", "restraint_loads")
 """The record criteria the quasi-static envelope stands for (its "combined")."""
 
 
-def mii_event_times(model, record: SimulatedRecord, criteria=ENVELOPE_MIIS) -> np.ndarray:
-    """Start times of the MII events (any of ``criteria``) of the configuration along the
-    record's true loads, as the study engine counts them (entries into the MII state
-    over the known steps)."""
+def mii_states(
+    model, load, angular_acceleration, roll_rad, pitch_rad, dt_s, criteria=ENVELOPE_MIIS
+) -> tuple[np.ndarray, np.ndarray]:
+    """(MII, known) per step of the configuration's equilibrium history along ``load``
+    [n, 3] from rest, as the study engine evaluates it (any of ``criteria``)."""
     from restraintopt.limits import record_miis
 
-    h = model.solve_history(record.load, record.angular_acceleration, dt_s=1.0 / record.fs)
-    m = record.motion
-    states = record_miis(h, m.displacement[:, 3], m.displacement[:, 4])
+    h = model.solve_history(load, angular_acceleration, dt_s=dt_s)
+    states = record_miis(h, roll_rad, pitch_rad)
     known = np.asarray(states.known, bool)
     mii = np.zeros(len(known), bool)
     for c in criteria:
         mii |= np.asarray(states[c], bool)
-    mii &= known
+    return mii & known, known
+
+
+def mii_event_times(model, record: SimulatedRecord, criteria=ENVELOPE_MIIS) -> np.ndarray:
+    """Start times of the MII events (any of ``criteria``) of the configuration along the
+    record's true loads, as the study engine counts them (entries into the MII state
+    over the known steps)."""
+    m = record.motion
+    mii, _ = mii_states(
+        model,
+        record.load,
+        record.angular_acceleration,
+        m.displacement[:, 3],
+        m.displacement[:, 4],
+        1.0 / record.fs,
+        criteria,
+    )
     start = mii & ~np.r_[False, mii[:-1]]
     return m.t[start]
 
@@ -208,12 +246,8 @@ def forecast_series(
     (``MruTransfer.run``, the same arithmetic as the advisor's per-sample path): (times,
     forecasts). The first is made once a full window is in."""
     from restraintopt.advisor.forecast import forecast
-    from restraintopt.advisor.loop import transfer_for_sample
-    from restraintopt.mru import MruRecord
 
-    tr = transfer_for_sample(samples[0], mru_position, centre_of_mass, fs)
-    seg = np.zeros(len(samples), bool)
-    res = tr.run(MruRecord(samples=samples, segment_start=seg, sample_rate_hz=fs))
+    res = _transferred(samples, mru_position, centre_of_mass, fs)
     t, lf, ok = res.t, res.load_factors, res.valid
     n = int(round(window_s * fs))
     times, out = [], []
@@ -225,3 +259,148 @@ def forecast_series(
         times.append(float(t[e - 1]))
         out.append(fc)
     return np.array(times), out
+
+
+@dataclass(frozen=True)
+class Climate:
+    """The population of conditions a calibration draws from (module docstring).
+
+    Attributes:
+        hs_m: significant wave height range, m, drawn log-uniformly.
+        heading_deg: encounter angle range, deg (Table-1: 90 = beam seas), uniform.
+        speed_kn: ship speed, kn.
+    The modal period is the most probable one at each Hs (``sea.most_probable_tp``).
+    """
+
+    hs_m: tuple[float, float] = (3.0, 8.0)
+    heading_deg: tuple[float, float] = (45.0, 135.0)
+    speed_kn: float = 15.0
+
+
+@dataclass(frozen=True, eq=False)
+class CalibrationSet:
+    """Forecasts and outcomes of a :func:`climate_calibration`, one per condition.
+
+    Attributes:
+        hs_m, tp_s, heading_deg: the conditions drawn.
+        probability: the forecast P(>= 1 MII in the exposure) (predictive).
+        probability_point: the same at the window's own statistics.
+        rate_per_hour: the forecast (predictive) MII rate.
+        from_rest: an MII in the exposure, history from rest at its start (the truth).
+        crossing: the exact loads cross the envelope in the exposure.
+        bedded_in: an MII in the exposure, history from the start of the record
+            (all False unless asked for).
+        flagged_steps: history steps without a verdict over all exposures (must be 0
+            for the outcomes to stand; they are left out of ``from_rest``).
+    """
+
+    hs_m: np.ndarray
+    tp_s: np.ndarray
+    heading_deg: np.ndarray
+    probability: np.ndarray
+    probability_point: np.ndarray
+    rate_per_hour: np.ndarray
+    from_rest: np.ndarray
+    crossing: np.ndarray
+    bedded_in: np.ndarray
+    flagged_steps: int
+
+
+def climate_calibration(
+    model,
+    surface,
+    rao,
+    *,
+    mru_position,
+    centre_of_mass,
+    n: int,
+    seed: int,
+    climate: Climate | None = None,
+    window_s: float = 1200.0,
+    exposure_s: float = 600.0,
+    fs: float = 10.0,
+    bedded_in: bool = False,
+    criterion: str = "combined",
+) -> CalibrationSet:
+    """``n`` forecasts, each on its own condition drawn from ``climate`` (module
+    docstring): a record of ``window_s + exposure_s`` (MRU with noise), the forecast from
+    the window, the outcomes over the exposure. Reproducible from ``seed``."""
+    from restraintopt.advisor.forecast import forecast
+    from restraintopt.sea import most_probable_tp
+
+    climate = climate or Climate()
+    rng = np.random.default_rng(seed)
+    lo, hi = np.log(climate.hs_m[0]), np.log(climate.hs_m[1])
+    n_w, n_e = int(round(window_s * fs)), int(round(exposure_s * fs))
+    cols = {k: [] for k in ("hs", "tp", "hd", "p", "pp", "rate", "rest", "cross", "bed")}
+    flagged = 0
+    for i in range(n):
+        hs = float(np.exp(rng.uniform(lo, hi)))
+        hd = float(rng.uniform(*climate.heading_deg))
+        tp = float(most_probable_tp(hs))
+        rec = simulate_condition(
+            rao,
+            hs=hs,
+            tp=tp,
+            heading_deg=hd,
+            speed_kn=climate.speed_kn,
+            duration_s=(n_w + n_e) / fs,
+            mru_position=mru_position,
+            centre_of_mass=centre_of_mass,
+            seed=[seed, i],
+            fs=fs,
+            noise_seed=seed * 7919 + i,
+        )
+        lf = _measured_load(rec.samples, mru_position, centre_of_mass, fs)[:n_w]
+        fc = forecast(surface, lf[np.all(np.isfinite(lf), axis=1)], fs, exposure_s).main(criterion)
+        m, exp_ = rec.motion, slice(n_w, n_w + n_e)
+        roll, pitch = m.displacement[:, 3], m.displacement[:, 4]
+        mii, known = mii_states(
+            model, rec.load[exp_], rec.angular_acceleration[exp_], roll[exp_], pitch[exp_], 1 / fs
+        )
+        flagged += int(np.sum(~known))
+        bed = False
+        if bedded_in:
+            mii_all, _ = mii_states(model, rec.load, rec.angular_acceleration, roll, pitch, 1 / fs)
+            bed = bool(mii_all[exp_].any())
+        u = surface.utilisation(rec.load[exp_])[surface.index(criterion)]
+        for key, value in (
+            ("hs", hs),
+            ("tp", tp),
+            ("hd", hd),
+            ("p", fc.probability),
+            ("pp", fc.probability_point),
+            ("rate", fc.rate_per_hour),
+            ("rest", bool(mii.any())),
+            ("cross", bool(np.any(u >= 1.0))),
+            ("bed", bed),
+        ):
+            cols[key].append(value)
+    a = {k: np.asarray(v) for k, v in cols.items()}
+    return CalibrationSet(
+        a["hs"],
+        a["tp"],
+        a["hd"],
+        a["p"],
+        a["pp"],
+        a["rate"],
+        a["rest"],
+        a["cross"],
+        a["bed"],
+        flagged,
+    )
+
+
+def _transferred(samples, mru_position, centre_of_mass, fs):
+    """The advisor's batch MRU transfer of a record (``MruTransfer.run``'s result)."""
+    from restraintopt.advisor.loop import transfer_for_sample
+    from restraintopt.mru import MruRecord
+
+    tr = transfer_for_sample(samples[0], mru_position, centre_of_mass, fs)
+    seg = np.zeros(len(samples), bool)
+    return tr.run(MruRecord(samples=samples, segment_start=seg, sample_rate_hz=fs))
+
+
+def _measured_load(samples, mru_position, centre_of_mass, fs) -> np.ndarray:
+    """Load factors at the centre of mass from MRU samples by the advisor's transfer."""
+    return _transferred(samples, mru_position, centre_of_mass, fs).load_factors

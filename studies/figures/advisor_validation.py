@@ -1,15 +1,23 @@
 """The advisor's validation figures (docs/advisor.md#4-validation): the reliability
 diagram of its forecasts and the advisory timeline of the bundled SS5 -> SS6 record.
 
-    python studies/figures/advisor_validation.py     # ~2 min on one core
+    python studies/figures/advisor_validation.py     # ~8 min on one core
 
-Free-standing Lynx (models/configurations/free-standing.yaml) on the DTMB 5415, 15 kn,
-beam seas. Calibration: 5 conditions (Hs 3.5-6 m at their most probable Tp, Bretschneider
-cos^2) x 6 h of simulated MRU records with sensor noise; a forecast every 10 min from the
-preceding 20 min; the outcome: whether the exact loads at the centre of mass cross the
-envelope (from rest) in the following 10 min, and whether the equilibrium history has an
-MII event there (the study engine's count). Writes advisor-calibration.png,
-advisor-change.png and advisor_validation.json next to this script.
+Free-standing Lynx (models/configurations/free-standing.yaml) on the DTMB 5415, 15 kn.
+
+* Calibration: 600 forecasts, each on its own condition of the default climate (Hs 3-8 m
+  log-uniform, encounter 45-135 deg, most probable Tp, Bretschneider cos^2), a simulated
+  MRU record with sensor noise: the forecast from the first 20 min, the outcome over the
+  next 10 min -- the equilibrium history from rest (the truth: the study engine's
+  verdict for an aircraft moved into place), the exact loads' envelope crossings, and the
+  history carried on from the record's start ("bedded in").
+* Steady conditions: five beam-sea conditions x 6 h, a forecast every 10 min: the
+  advisory's mean P against the from-rest verdicts over the exposures (Clopper-Pearson
+  95 %), and the forecast rate against the envelope crossings and the study's count
+  along the whole record.
+
+Writes advisor-calibration.png, advisor-change.png and advisor_validation.json next to
+this script.
 """
 
 from __future__ import annotations
@@ -37,6 +45,63 @@ from restraintopt.ship import read_rao  # noqa: E402
 CONDITIONS = [(3.5, 10.2), (4.5, 11.7), (5.0, 12.4), (5.5, 13.0), (6.0, 13.5)]
 HOURS = 6.0
 EXPOSURE_S = 600.0
+N_CLIMATE = 600
+EDGES = (0.0, 0.01, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.9, 1.0)
+
+
+def steady_condition(v, surface, model, rao, mru, com, k, condition) -> dict:
+    """One beam-sea condition over HOURS: the advisory against the study's verdicts."""
+    from scipy import stats
+
+    hs, tp = condition
+    rec = v.simulate_condition(
+        rao,
+        hs=hs,
+        tp=tp,
+        heading_deg=90.0,
+        speed_kn=15.0,
+        duration_s=HOURS * 3600,
+        mru_position=mru,
+        centre_of_mass=com,
+        seed=900 + k,
+    )
+    m, fs = rec.motion, rec.fs
+    u = surface.utilisation(rec.load)[0]
+    inside = u >= 1.0
+    n_cross = int(np.sum(inside & ~np.r_[False, inside[:-1]]))
+    n_study = len(v.mii_event_times(model, rec))
+    tt, fcs = v.forecast_series(surface, rec.samples, mru, com, fs, exposure_s=EXPOSURE_S)
+    keep = [i for i, t in enumerate(tt) if t + EXPOSURE_S <= m.t[-1]]
+    tt, fcs = [tt[i] for i in keep], [fcs[i] for i in keep]
+    verdicts = []
+    for t in tt:
+        w = slice(int(round(t * fs)) + 1, int(round((t + EXPOSURE_S) * fs)) + 1)
+        mii, known = v.mii_states(
+            model,
+            rec.load[w],
+            rec.angular_acceleration[w],
+            m.displacement[w, 3],
+            m.displacement[w, 4],
+            1 / fs,
+        )
+        assert known.all(), "a flagged step in a steady condition's exposure"
+        verdicts.append(bool(mii.any()))
+    n, hits = len(verdicts), int(np.sum(verdicts))
+    lo = float(stats.beta.ppf(0.025, hits, n - hits + 1)) if hits else 0.0
+    hi = float(stats.beta.ppf(0.975, hits + 1, n - hits)) if hits < n else 1.0
+    row = {
+        "hs_m": hs,
+        "tp_s": tp,
+        "exposures": n,
+        "advisory_probability": float(np.mean([f.main().probability for f in fcs])),
+        "study_from_rest": hits / n,
+        "study_interval_95": [lo, hi],
+        "forecast_rate_per_hour": float(np.mean([f.main().rate_per_hour for f in fcs])),
+        "envelope_crossings_per_hour": n_cross / HOURS,
+        "study_events_per_hour_whole_record": n_study / HOURS,
+    }
+    print(row, flush=True)
+    return row
 
 
 def main() -> None:
@@ -51,71 +116,68 @@ def main() -> None:
     rao = read_rao(cfg.ship.rao_path, format=cfg.ship.rao_format)
     mru = np.asarray(cfg.ship.mru_position) - np.asarray(cfg.ship.centre_of_rotation)
     com = configuration_point(cfg)
-    p, o_env, o_hist, per = [], [], [], []
-    for k, (hs, tp) in enumerate(CONDITIONS):
-        rec = v.simulate_condition(
-            rao,
-            hs=hs,
-            tp=tp,
-            heading_deg=90.0,
-            speed_kn=15.0,
-            duration_s=HOURS * 3600,
-            mru_position=mru,
-            centre_of_mass=com,
-            seed=900 + k,
-        )
-        u = surface.utilisation(rec.load)[0]
-        inside = u >= 1.0
-        ev_env = rec.motion.t[inside & ~np.r_[False, inside[:-1]]]
-        ev_hist = v.mii_event_times(model, rec)
-        tt, fcs = v.forecast_series(surface, rec.samples, mru, com, 10.0, exposure_s=EXPOSURE_S)
-        pk = np.array([f.main().probability for f in fcs])
-        p += list(pk)
-        o_env += list(v.outcomes(ev_env, tt, EXPOSURE_S))
-        o_hist += list(v.outcomes(ev_hist, tt, EXPOSURE_S))
-        rate = float(np.mean([f.main().rate_per_hour for f in fcs]))
-        per.append(
-            {
-                "hs_m": hs,
-                "tp_s": tp,
-                "forecast_rate_per_hour": rate,
-                "envelope_crossings_per_hour": len(ev_env) / HOURS,
-                "history_events_per_hour": len(ev_hist) / HOURS,
-            }
-        )
-        print(per[-1], flush=True)
-    p, o_env, o_hist = map(np.array, (p, o_env, o_hist))
-    result = {"conditions": per, "forecasts": int(p.size)}
-    fig, ax = plt.subplots(figsize=(5.5, 5), constrained_layout=True)
+    cs = v.climate_calibration(
+        model,
+        surface,
+        rao,
+        mru_position=mru,
+        centre_of_mass=com,
+        n=N_CLIMATE,
+        seed=2026,
+        bedded_in=True,
+    )
+    result = {
+        "climate": {"hs_m": [3.0, 8.0], "heading_deg": [45.0, 135.0], "speed_kn": 15.0},
+        "forecasts": int(cs.probability.size),
+        "flagged_steps": cs.flagged_steps,
+        "crossing_agrees_with_from_rest": float(np.mean(cs.crossing == cs.from_rest)),
+    }
+    fig, ax = plt.subplots(figsize=(5.8, 5.2), constrained_layout=True)
     ax.plot([0, 1], [0, 1], "k:", lw=1)
-    for o, label, colour in (
-        (o_env, "envelope crossings (from rest)", "#08519c"),
-        (o_hist, "equilibrium history (study count)", "#d73027"),
+    for o, label, colour, key in (
+        (cs.from_rest, "equilibrium history from rest (truth)", "#d73027", "from_rest"),
+        (cs.crossing, "exact loads cross the envelope", "#08519c", "crossing"),
+        (cs.bedded_in, "history from the record start (bedded in)", "#969696", "bedded_in"),
     ):
-        bs, clim = v.brier_score(p, o)
-        z = v.spiegelhalter_z(p, o)
-        table = v.reliability_table(p, o)
-        result[label] = {"brier": bs, "climatology": clim, "spiegelhalter_z": z, "table": table}
-        mp = [r[3] for r in table]
-        fr = [r[4] for r in table]
-        se = [r[5] for r in table]
+        o = o.astype(float)
+        for q, name in ((cs.probability, ""), (cs.probability_point, "_point")):
+            bs, clim = v.brier_score(q, o)
+            result[key + name] = {
+                "observed": float(o.mean()),
+                "mean_forecast": float(q.mean()),
+                "brier": bs,
+                "climatology": clim,
+                "spiegelhalter_z": v.spiegelhalter_z(q, o),
+                "table": v.reliability_table(q, o, edges=EDGES),
+            }
+        r = result[key]
+        table = r["table"]
         ax.errorbar(
-            mp,
-            fr,
-            yerr=2 * np.array(se),
+            [t[3] for t in table],
+            [t[4] for t in table],
+            yerr=2 * np.array([t[5] for t in table]),
             fmt="o-",
             color=colour,
             capsize=3,
-            label=f"{label}: Brier {bs:.3f} (clim. {clim:.3f}), Z {z:.2f}",
+            label=f"{label}: Brier {r['brier']:.3f} (clim. {r['climatology']:.3f}), "
+            f"Z {r['spiegelhalter_z']:+.2f}",
         )
+        print(key, {k: r[k] for k in ("observed", "brier", "climatology", "spiegelhalter_z")})
     ax.set_xlabel("forecast P(≥1 MII in 10 min)")
     ax.set_ylabel("observed frequency (±2 SE)")
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
-    ax.legend(fontsize=7, loc="upper left")
-    ax.set_title(f"advisor reliability: {p.size} forecasts, Hs 3.5-6 m, beam seas", fontsize=9)
+    ax.legend(fontsize=6.5, loc="upper left")
+    ax.set_title(
+        f"advisor reliability: {cs.probability.size} conditions, Hs 3-8 m, 45-135°, 15 kn",
+        fontsize=9,
+    )
     fig.savefig(HERE / "advisor-calibration.png", dpi=120)
     plt.close(fig)
+
+    result["steady"] = [
+        steady_condition(v, surface, model, rao, mru, com, k, c) for k, c in enumerate(CONDITIONS)
+    ]
 
     rec = read_mru_csv(ROOT / "models" / "mru" / "sample-dtmb5415-ss5-to-ss6-beam.csv")
     settings = AdvisorSettings()
@@ -137,7 +199,7 @@ def main() -> None:
         "free-standing Lynx, exposure 10 min",
     )
     (HERE / "advisor_validation.json").write_text(json.dumps(result, indent=1, default=float))
-    print(json.dumps({k: result[k] for k in ("change",)}, indent=1))
+    print(json.dumps({k: result[k] for k in ("change", "steady")}, indent=1))
 
 
 if __name__ == "__main__":
