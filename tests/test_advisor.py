@@ -129,6 +129,68 @@ def test_polyhedral_design_points_agree_with_ray_form(setup):
     assert np.allclose(mine[0].load, ref["design_load"].values[0, 0, :3], atol=0.01)
 
 
+def test_triangle_probability_against_sampling_and_half_plane():
+    """The bivariate normal probability of triangles (Owen's T decomposition) against
+    2 million samples, and a triangle that is nearly the half-plane x > h: Q(h)."""
+    rng = np.random.default_rng(5)
+    tri = rng.uniform(-2.5, 2.5, size=(6, 3, 2))
+    x = rng.standard_normal((2_000_000, 2))
+    got = v.triangle_probability(tri[:, 0], tri[:, 1], tri[:, 2])
+    for (a, b, c), p in zip(tri, got, strict=True):
+        s = [
+            (q - p0)[0] * (x - p0)[:, 1] - (q - p0)[1] * (x - p0)[:, 0]
+            for p0, q in ((a, b), (b, c), (c, a))
+        ]
+        inside = (np.all(np.array(s) >= 0, axis=0)) | (np.all(np.array(s) <= 0, axis=0))
+        assert p == pytest.approx(inside.mean(), abs=4 * math.sqrt(p * (1 - p) / len(x)) + 1e-5)
+    h, far = 1.3, 1e5
+    half = v.triangle_probability(
+        np.array([[h, -far]]), np.array([[h, far]]), np.array([[far, 0.0]])
+    )
+    assert half[0] == pytest.approx(stats.norm.sf(h), rel=1e-4)
+
+
+def test_outcrossing_rate_of_a_cube_and_of_the_envelope():
+    """Belyaev's facet integral on an envelope that is exactly a cube of half-side r about
+    rest (8 corner directions), isotropic load and rate: 6 s/(2 pi) exp(-r^2/2)
+    (2 Phi(r) - 1)^2 in closed form; the forecast's first-order rate (design points'
+    tangent planes) is that without the (2 Phi(r) - 1)^2."""
+    from types import SimpleNamespace
+
+    r, s = 2.5, 0.7
+    corners = np.array([[i, j, k] for i in (-1, 1) for j in (-1, 1) for k in (-1, 1)], float)
+    cube = EnvelopeSurface(
+        criteria=("combined",),
+        directions=corners,
+        reach_t=np.full((1, 8), r * math.sqrt(3.0)),
+        binding=np.full((1, 8), "sliding", dtype=object),
+        element=np.full((1, 8), "", dtype=object),
+        status=np.full((1, 8), "verified", dtype=object),
+        t_max=10.0,
+    )
+    st = SimpleNamespace(mean=REST_LOAD, covariance=np.eye(3), rate_covariance=s * s * np.eye(3))
+    exact = 6 * s / (2 * math.pi) * math.exp(-r * r / 2) * (2 * stats.norm.cdf(r) - 1) ** 2
+    assert v.outcrossing_rate(cube, "combined", st) == pytest.approx(exact, rel=1e-9)
+    dps = cube.design_points("combined", REST_LOAD, np.eye(3), max_points=6)
+    assert [dp.beta for dp in dps] == pytest.approx([r] * 6, rel=1e-12)
+    first_order = sum(s / (2 * math.pi) * math.exp(-(dp.beta**2) / 2) for dp in dps)
+    assert first_order * (2 * stats.norm.cdf(r) - 1) ** 2 == pytest.approx(exact, rel=1e-9)
+
+
+def test_first_order_rate_agrees_with_the_whole_envelope_integral(setup):
+    """On an SS6 window the forecast's first-order rate (design points' tangent planes)
+    against Belyaev's integral over every facet of the polyhedron: within 5 %."""
+    from restraintopt.advisor.forecast import forecast
+
+    rec = _record(setup, *SS6, 0.4, seed=31)
+    lf = _transferred(setup, rec.samples).load_factors
+    lf = lf[np.all(np.isfinite(lf), axis=1)]
+    fc = forecast(setup["surface"], lf, 10.0, 600.0)
+    whole = v.outcrossing_rate(setup["surface"], "combined", fc.window) * 3600
+    assert fc.main().rate_point_per_hour == pytest.approx(whole, rel=0.05)
+    assert whole > 0.05  # a rate that matters, not two zeros
+
+
 # ----------------------------------------------------------------------------- spectra
 def test_welch_variance_matches_record_and_frequency_domain(setup):
     """1 h of SS6 through the MRU: the Welch m0 of each load factor equals the window's own
@@ -187,6 +249,10 @@ def test_forecasts_are_calibrated(calibration):
         wrong = -np.expm1(factor * np.log1p(-p))
         assert abs(v.spiegelhalter_z(wrong, o)) > 2.5, factor
     assert np.mean(cs.crossing == cs.from_rest) > 0.95
+    # where the light says go (P < 1 %), MIIs are that rare (3 binomial SE)
+    go = p < AdvisorSettings().rules.go_probability
+    q = AdvisorSettings().rules.go_probability
+    assert o[go].mean() <= q + 3 * math.sqrt(q * (1 - q) / go.sum()), (go.sum(), o[go].sum())
 
 
 @pytest.fixture(scope="module")

@@ -29,9 +29,11 @@ sliding window of the load factors at the aircraft's centre of mass.
    and the probability's interval come from the chi^2 quantiles of c.
 4. **Predictive values.** The rate and P reported are averaged over that law of c (the
    window's statistics are an estimate: taking them as the truth makes the forecasts too
-   sharp -- too high when a window happened to be rough, too low when calm; the
-   calibration test shows it); the values at c = 1 are kept as ``rate_point_per_hour``
-   and ``probability_point``.
+   sharp -- too high when a window happened to be rough, too low when calm); the
+   values at c = 1 are kept as ``rate_point_per_hour`` and ``probability_point``. This
+   average is the Bayesian predictive under a prior flat in log-variance: the forecasts
+   are calibrated over conditions spread in log Hs, which is how
+   ``advisor.validation.climate_calibration`` tests them (docs/advisor.md#4-validation).
 """
 
 from __future__ import annotations

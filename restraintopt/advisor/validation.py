@@ -40,7 +40,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.special import owens_t
 
+from restraintopt.advisor.surface import REST_LOAD
 from restraintopt.mru import MruNoise, blend_histories, mru_samples
 from restraintopt.sea import bretschneider, default_frequency_range, wave_components
 from restraintopt.ship import load_factors, ship_motion
@@ -56,11 +58,14 @@ __all__ = [
     "climate_calibration",
     "brier_score",
     "mii_event_times",
+    "mii_states",
     "outcomes",
+    "outcrossing_rate",
     "reliability_table",
     "spiegelhalter_z",
     "simulate_condition",
     "simulate_change",
+    "triangle_probability",
 ]
 
 
@@ -404,3 +409,68 @@ def _transferred(samples, mru_position, centre_of_mass, fs):
 def _measured_load(samples, mru_position, centre_of_mass, fs) -> np.ndarray:
     """Load factors at the centre of mass from MRU samples by the advisor's transfer."""
     return _transferred(samples, mru_position, centre_of_mass, fs).load_factors
+
+
+def outcrossing_rate(surface, criterion: str, stats_, c: float = 1.0) -> float:
+    """The Gaussian load's out-crossing rate (per s) of the whole polyhedral envelope, by
+    Belyaev's surface integral over every facet (the check of the forecast's first-order
+    rate, which keeps only the design points' tangent planes):
+
+        nu = sum_f  sigma_f' / (2 pi)  exp(-h_f^2 / 2)  P2_f
+
+    in standard-normal space u = L^-1 (l - mean) (Sigma / c = L L^T): h_f the signed
+    distance of facet f's plane from the origin, P2_f the 2-D standard normal probability
+    of the facet's triangle in its plane (about the foot of the perpendicular, by Owen's
+    T function), sigma_f'^2 = n_f^T C n_f the variance of the rate normal to it
+    (C = L^-1 Sigma' L^-T / c). The load and its rate are taken independent at one
+    instant (exact for a scalar process). ``c``: the window's variance factor."""
+    k = surface.index(criterion)
+    chol = np.linalg.cholesky(stats_.covariance / c)
+    linv = np.linalg.inv(chol)
+    p = (surface.vertices[k] - stats_.mean) @ linv.T
+    a, b, cc = (p[surface.facets[:, j]] for j in range(3))
+    n = np.cross(b - a, cc - a)
+    n /= np.linalg.norm(n, axis=1, keepdims=True)
+    rest = linv @ (REST_LOAD - stats_.mean)
+    n *= np.sign(np.einsum("fi,fi->f", n, a - rest))[:, None]  # outward: away from rest
+    h = np.einsum("fi,fi->f", n, a)
+    foot = h[:, None] * n
+    helper = np.where(np.abs(n[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
+    e1 = np.cross(n, helper)
+    e1 /= np.linalg.norm(e1, axis=1, keepdims=True)
+    e2 = np.cross(n, e1)
+
+    def plane(x):
+        return np.stack([np.einsum("fi,fi->f", x - foot, e) for e in (e1, e2)], axis=1)
+
+    p2 = triangle_probability(plane(a), plane(b), plane(cc))
+    rate_c = linv @ (stats_.rate_covariance / c) @ linv.T
+    sigma = np.sqrt(np.einsum("fi,ij,fj->f", n, rate_c, n))
+    return float(np.sum(sigma / (2 * np.pi) * np.exp(-0.5 * h * h) * p2))
+
+
+def triangle_probability(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Standard bivariate normal probability of triangles with vertices a, b, c [F, 2].
+
+    Each triangle is the signed sum of the three triangles (origin, edge); each of those
+    is split at the foot of the perpendicular from the origin into right triangles,
+    whose probability is atan(k/d)/(2 pi) - T(d, k/d) (Owen's T; d the distance to the
+    edge's line, k the leg along it)."""
+
+    def cross(p, q):
+        return p[:, 0] * q[:, 1] - p[:, 1] * q[:, 0]
+
+    def right(d, k):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.abs(k) / d
+            r = np.arctan(ratio) / (2 * np.pi) - owens_t(d, ratio)
+        return np.sign(k) * np.where(d > 1e-12, r, 0.0)
+
+    total = np.zeros(len(a))
+    for p, q in ((a, b), (b, c), (c, a)):
+        t = (q - p) / np.linalg.norm(q - p, axis=1, keepdims=True)
+        d_signed = cross(p, t)
+        d = np.abs(d_signed)
+        kp, kq = np.einsum("fi,fi->f", p, t), np.einsum("fi,fi->f", q, t)
+        total += np.sign(d_signed) * (right(d, kq) - right(d, kp))
+    return total * np.sign(cross(b - a, c - a))

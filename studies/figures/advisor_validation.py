@@ -49,6 +49,28 @@ N_CLIMATE = 600
 EDGES = (0.0, 0.01, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.9, 1.0)
 
 
+def settings_rules():
+    return AdvisorSettings().rules
+
+
+def light_table(p, outcome, rules) -> list[dict]:
+    """Per light (from P alone): forecasts, mean P, the observed frequency of MIIs."""
+    state = rules.from_probability(p)
+    rows = []
+    for k, name in enumerate(("go", "caution", "no-go")):
+        sel = state == k
+        rows.append(
+            {
+                "light": name,
+                "forecasts": int(sel.sum()),
+                "mean_probability": float(p[sel].mean()) if sel.any() else None,
+                "observed": float(outcome[sel].mean()) if sel.any() else None,
+                "miis": int(outcome[sel].sum()),
+            }
+        )
+    return rows
+
+
 def steady_condition(v, surface, model, rao, mru, com, k, condition) -> dict:
     """One beam-sea condition over HOURS: the advisory against the study's verdicts."""
     from scipy import stats
@@ -175,6 +197,8 @@ def main() -> None:
     fig.savefig(HERE / "advisor-calibration.png", dpi=120)
     plt.close(fig)
 
+    result["lights"] = light_table(cs.probability, cs.from_rest, settings_rules())
+    print("lights", result["lights"])
     result["steady"] = [
         steady_condition(v, surface, model, rao, mru, com, k, c) for k, c in enumerate(CONDITIONS)
     ]
