@@ -89,9 +89,14 @@ def _surface(cfg, args, out: Path):
         return EnvelopeSurface.from_json(path)
     print(f"solving the envelope ({args.directions} rays x {len(criteria)}) ...", file=sys.stderr)
     surface = EnvelopeSurface.compute(cfg, n_directions=args.directions, criteria=criteria)
-    bad = int(sum(np.sum(~np.isfinite(r)) for r in surface.reach_t))
-    if bad:
-        print(f"warning: {bad} envelope rays did not verify (margins there: unknown)")
+    bad = {c: int(np.sum(~np.isfinite(r))) for c, r in zip(criteria, surface.reach_t, strict=True)}
+    if any(bad.values()):
+        which = ", ".join(f"{c} {n}" for c, n in bad.items() if n)
+        clean = [c for c, n in bad.items() if not n]
+        print(
+            f"warning: {sum(bad.values())} envelope rays did not verify ({which}; margins "
+            f"there: unknown)" + (f"; all verified: {', '.join(clean)}" if clean else "")
+        )
     surface.to_json(path)
     return surface
 
