@@ -12,6 +12,7 @@ something that can disagree with it:
 
 from __future__ import annotations
 
+import importlib
 import math
 from dataclasses import replace
 from pathlib import Path
@@ -36,6 +37,8 @@ from restraintopt.limits.optimisation import bisect_ray, envelope, write_envelop
 from restraintopt.limits.optimisation import ray as ray_module
 from restraintopt.limits.optimisation.envelope import direct_solve
 from restraintopt.limits.optimisation.ray import unit_direction
+
+envelope_module = importlib.import_module("restraintopt.limits.optimisation.envelope")
 
 ROOT = Path(__file__).resolve().parents[1]
 FREE = ROOT / "models" / "configurations" / "free-standing.yaml"
@@ -247,9 +250,12 @@ def test_every_limit_is_confirmed_by_direct_solves_either_side(lynx):
     np.testing.assert_allclose(t, mirrored, rtol=1e-4)
 
 
-def test_an_nlp_answer_that_is_off_is_flagged_never_a_limit(lynx, monkeypatch):
-    """If the NLP returned a boundary 10 % short, the outside solve shows no MII: the ray
-    is flagged with that reason and no limit is reported (NaN)."""
+def test_an_nlp_answer_that_is_off_is_never_a_limit(lynx, monkeypatch):
+    """If the NLP returned a boundary 10 % short, the outside solve shows no MII: that
+    number is withheld, and the ray's limit comes from the bisection fallback, held to
+    the same two-sided check -- within 0.2 % of the true NLP answer; with the fallback's
+    check failing too, the ray is flagged with the reason and no limit (NaN)."""
+    right = envelope(lynx, directions=[[1.0, 0.0]], axes=("ny", "nz"))["limit_t"].values[0, 0]
     problem = ray_module.ray_problem(lynx)
     original = problem.solve
 
@@ -260,9 +266,37 @@ def test_an_nlp_answer_that_is_off_is_flagged_never_a_limit(lynx, monkeypatch):
 
     monkeypatch.setattr(problem, "solve", short)
     ds = envelope(lynx, directions=[[1.0, 0.0]], axes=("ny", "nz"))
+    assert ds["status"].values[0, 0] == "verified" and ds["mode"].values[0, 0] == "bisection"
+    assert "shows no combined MII" in ds["detail"].values[0, 0]
+    assert ds["nlp_t"].values[0, 0] == pytest.approx(0.9 * right, rel=1e-9)
+    assert ds["limit_t"].values[0, 0] == pytest.approx(right, rel=2e-3)
+
+    monkeypatch.setattr(envelope_module, "bisection_fallback", lambda *a, **k: None)
+    ds = envelope(lynx, directions=[[1.0, 0.0]], axes=("ny", "nz"))
     assert ds["status"].values[0, 0] == "flagged"
     assert "shows no combined MII" in ds["detail"].values[0, 0]
     assert np.isnan(ds["limit_t"].values[0, 0]) and np.isnan(ds["boundary_load"].values[0, 0, 1])
+
+
+def test_failed_rays_are_rescued_by_the_bisection_fallback():
+    """Downward rays of the free-standing Lynx where IPOPT reports an infeasible problem
+    from a cold start: each criterion's limit comes from the scanned bisection and its
+    two-sided check; the sliding criterion's agrees with the combined envelope's NLP
+    answer (sliding binds there) within 0.5 %; the ones bound by no equilibrium agree
+    with each other."""
+    cfg = load(ROOT / "models" / "configurations" / "free-standing.yaml")
+    model = EquilibriumModel.from_configuration(cfg)
+    d = [[0.099, 0.052, -0.994]]
+    names = ("combined", "toppling", "sliding", "restraint_loads")
+    ds = envelope(model, directions=d, axes=("nx", "ny", "nz"), criteria=names)
+    status = dict(zip(names, ds["status"].values[:, 0], strict=True))
+    assert set(status.values()) == {"verified"}, status
+    t = dict(zip(names, ds["limit_t"].values[:, 0], strict=True))
+    assert ds["binding"].values[0, 0] == "sliding"
+    assert ds["binding"].values[2, 0] == "sliding"
+    assert t["sliding"] == pytest.approx(t["combined"], rel=5e-3)
+    assert t["toppling"] == pytest.approx(t["restraint_loads"], rel=1e-9)
+    assert t["toppling"] > t["sliding"]
 
 
 def test_dataset_csv_and_bad_input(lynx, tmp_path):

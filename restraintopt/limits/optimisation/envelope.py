@@ -14,7 +14,11 @@ two direct solves of the equilibrium model from rest (``EquilibriumModel.solve``
 * just outside, at t* (1 + delta): no equilibrium exists, or an MII of the criterion does.
 
 Only then is t* a limit (``status`` "verified"); otherwise it is flagged with the reason
-and its number is withheld (NaN). A ray along which nothing binds before ``t_max`` is
+and its number is withheld (NaN). Where the NLP fails (e.g. IPOPT finds a cold-started
+ray infeasible) or its answer does not pass the check, the ray is solved again by
+bisection of direct solves, scanned from rest in steps of ``SCAN_STEP`` so that it finds
+the first boundary, and held to the same two-sided check (``mode`` "bisection", the
+NLP's trouble kept in ``detail``). A ray along which nothing binds before ``t_max`` is
 "not reached" (its inside check at t_max must verify).
 
 Criteria: ``existence`` (no equilibrium only), ``toppling``, ``sliding``,
@@ -48,6 +52,9 @@ ENVELOPES = (*CRITERIA, "combined")
 
 VERIFY_DELTA = 0.005
 """Relative distance of the two verifying direct solves from the boundary."""
+
+SCAN_STEP = 0.01
+"""Step in t (load-factor units) of the bisection fallback's scan for its bracket."""
 
 MII_OF = {
     "existence": (),
@@ -204,11 +211,14 @@ def bisect_ray(
     t_max: float = T_MAX,
     mu: float | None = None,
     rest: np.ndarray | None = None,
+    scan_step: float | None = None,
 ) -> tuple[float, float, int]:
     """The boundary along a ray by bisection of direct solves from rest (the baseline
     the NLP is checked against): (t_lo, t_hi, solves) with t_lo MII-free and verified,
     t_hi not (an MII of the envelope or no equilibrium; a flagged solve counts as not
-    MII-free and ends the search there). The bracket is found by doubling from 0.05.
+    MII-free and ends the search there). The bracket is found by doubling from 0.05, or,
+    with ``scan_step``, by steps of that size from 0 (the MII-free part of a ray need not
+    be one interval: doubling can step over an MII and find a later boundary).
     (inf, inf, n) if nothing binds up to t_max."""
     miis = MII_OF[envelope_name]
     rest = model.full_load((0.0, 0.0, 1.0)) if rest is None else np.asarray(rest, float)
@@ -222,9 +232,9 @@ def bisect_ray(
         _, mii = mii_state(res, miis)
         return bool(res.converged and mii is False)
 
-    lo, hi = 0.0, 0.05
+    lo, hi = 0.0, scan_step or 0.05
     while ok(hi):
-        lo, hi = hi, 2.0 * hi
+        lo, hi = hi, (hi + scan_step if scan_step else 2.0 * hi)
         if lo >= t_max:
             return math.inf, math.inf, solves
     while hi - lo > rel * hi:
@@ -234,6 +244,42 @@ def bisect_ray(
         else:
             hi = mid
     return lo, hi, solves
+
+
+def bisection_fallback(
+    model,
+    rest: np.ndarray,
+    direction: np.ndarray,
+    envelope_name: str,
+    *,
+    t_max: float = T_MAX,
+    mu: float | None = None,
+    delta: float = VERIFY_DELTA,
+) -> tuple[float, Check, str] | None:
+    """The boundary along a ray where the NLP failed or its answer did not verify:
+    :func:`bisect_ray` (scanned in steps of ``SCAN_STEP``, relative bracket 1e-3, inside
+    the check's delta), then :func:`check_boundary` at its MII-free end, so that the
+    number stands only if a verified MII-free solve just inside and a proven MII (or no
+    equilibrium) just outside confirm it. Returns (t, check, binding), binding the first
+    of the envelope's MIIs shown outside ("existence" for no equilibrium); a ray with
+    nothing up to t_max is checked there ("not reached"); None if nothing verifies."""
+    lo, _, _ = bisect_ray(
+        model, direction, envelope_name, t_max=t_max, mu=mu, rest=rest, scan_step=SCAN_STEP
+    )
+    reached = math.isfinite(lo)
+    t = lo if reached else t_max
+    if reached and lo <= 0.0:
+        return None
+    chk = check_boundary(
+        model, rest, direction, t, envelope_name, reached=reached, delta=delta, mu=mu
+    )
+    if chk.status == "flagged":
+        return None
+    if not reached:
+        return t, chk, "not reached"
+    shown = [k for k in MII_OF[envelope_name] if k in chk.outside.split("MII:")[-1]]
+    binding = shown[0] if shown and chk.outside.startswith("verified") else "existence"
+    return t, chk, binding
 
 
 # ------------------------------------------------------------------ envelope
@@ -386,6 +432,24 @@ def envelope(
             strings["binding"][i, j] = s.binding
             strings["element"][i, j] = s.element
             strings["mode"][i, j] = s.mode
+            if verify and (not s.success or c.status == "flagged"):
+                # the NLP gave no verified answer: the ray by bisection of direct solves,
+                # held to the same two-sided check (module docstring)
+                why = f"NLP did not converge: {s.return_status}" if not s.success else c.detail
+                rescued = bisection_fallback(
+                    model, rest, d9[j], name, t_max=t_max, mu=mu, delta=delta
+                )
+                if rescued is not None:
+                    t_b, chk, binding = rescued
+                    strings["status"][i, j] = chk.status
+                    strings["inside"][i, j] = chk.inside
+                    strings["outside"][i, j] = chk.outside
+                    strings["binding"][i, j] = binding
+                    strings["element"][i, j] = ""
+                    strings["mode"][i, j] = "bisection"
+                    detail[i, j] = f"{why}; limit by bisection of direct solves"
+                    limit[i, j] = t_b if chk.status == "verified" else np.nan
+                    continue
             if not s.success:
                 strings["status"][i, j] = "failed"
                 detail[i, j] = f"NLP did not converge: {s.return_status}"
