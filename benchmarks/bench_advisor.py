@@ -1,6 +1,7 @@
 """The advisor's speed on one core: a new MRU sample processed (transfer to the CoM,
 margins now against the envelope, ring buffer) and the forecast refreshed (Welch on the
-20-min and 5-min windows, polyhedral FORM, intervals, light).
+20-min and 5-min windows, polyhedral FORM, intervals, light), and the tracking of the
+aircraft's own equilibrium history, one 10-s block per refresh.
 
     python benchmarks/bench_advisor.py      # ~1 min; writes benchmarks/results/advisor.json
 
@@ -23,6 +24,8 @@ sys.path.insert(0, str(ROOT))
 
 from restraintopt.advisor.loop import Advisor, AdvisorSettings  # noqa: E402
 from restraintopt.advisor.surface import EnvelopeSurface  # noqa: E402
+from restraintopt.advisor.tracking import StateTracker  # noqa: E402
+from restraintopt.equilibrium.model import EquilibriumModel  # noqa: E402
 from restraintopt.io import load  # noqa: E402
 from restraintopt.limits.optimisation.worst_case import configuration_point  # noqa: E402
 from restraintopt.mru import read_mru_csv  # noqa: E402
@@ -49,6 +52,15 @@ def main() -> None:
         adv.refresh()
         refresh.append(time.perf_counter() - a)
     refresh = np.array(refresh)
+    # tracking: the record's load factors at the CoM in 10-s blocks (the first compiles)
+    t_w, lf_w = adv.window()
+    tracker = StateTracker(EquilibriumModel.from_configuration(cfg), 10.0)
+    blocks = []
+    for k in range(0, len(lf_w), 100):
+        a = time.perf_counter()
+        tracker.advance(t_w[k : k + 100], lf_w[k : k + 100])
+        blocks.append(time.perf_counter() - a)
+    blocks = np.array(blocks[1:])
     out = {
         "machine": platform.platform(),
         "cpu_count": os.cpu_count(),
@@ -62,6 +74,12 @@ def main() -> None:
         "refresh_ms": {
             "median": 1e3 * float(np.median(refresh)),
             "max": 1e3 * float(refresh.max()),
+        },
+        "tracking_block_10s_ms": {
+            "median": 1e3 * float(np.median(blocks)),
+            "max": 1e3 * float(blocks.max()),
+            "blocks": int(blocks.size),
+            "flagged_steps": int(tracker.state.flagged),
         },
         "window_samples": int(adv.window()[1].shape[0]),
         "facets": int(len(surface.facets)),

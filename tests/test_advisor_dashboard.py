@@ -18,7 +18,9 @@ from conftest import ROOT
 from restraintopt.advisor.dashboard import COLOURS, Dashboard
 from restraintopt.advisor.loop import Advisor, AdvisorSettings, run_live
 from restraintopt.advisor.surface import EnvelopeSurface
+from restraintopt.advisor.tracking import StateTracker
 from restraintopt.api import load
+from restraintopt.equilibrium.model import EquilibriumModel
 from restraintopt.limits.optimisation import worst_case as wc
 from restraintopt.mru import LineReceiver, MruStream, send_lines
 
@@ -40,7 +42,8 @@ def test_dashboard_in_headless_chromium(tmp_path):
     surface = EnvelopeSurface.compute(cfg, n_directions=40)
     mru = np.asarray(cfg.ship.mru_position) - np.asarray(cfg.ship.centre_of_rotation)
     settings = AdvisorSettings(min_window_s=120.0, short_window_s=60.0, refresh_s=10.0)
-    adv = Advisor(surface, mru, wc.configuration_point(cfg), 10.0, settings)
+    tracker = StateTracker(EquilibriumModel.from_configuration(cfg), 10.0)
+    adv = Advisor(surface, mru, wc.configuration_point(cfg), 10.0, settings, tracker=tracker)
     lines = [x for x in SAMPLE.read_text().splitlines() if not x.startswith("#")][:3001]
     with LineReceiver("127.0.0.1", 0, protocol="tcp") as rx, Dashboard(adv) as dash:
         stream = MruStream(rx, format="csv", sample_rate_hz=10.0)
@@ -59,6 +62,9 @@ def test_dashboard_in_headless_chromium(tmp_path):
     assert f"{100 * fc.probability:.2g}%" in dom
     assert f"{fc.beta:.2f}" in dom
     assert 'id="point"' in dom and 'id="envelope"' in dom
+    wheel, moved = tracker.state.most_moved
+    assert tracker.state.steps > 2900 and tracker.state.flagged == 0
+    assert f"{1000 * moved:.0f} mm ({wheel}), limit 150 mm" in dom
     import matplotlib.image as mpimg
 
     img = (mpimg.imread(shot)[..., :3] * 255).astype(int)

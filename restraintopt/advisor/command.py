@@ -75,6 +75,12 @@ def add_parser(sub) -> None:
         help="envelope(s) (repeat); default combined and each criterion",
     )
     p.add_argument("--refresh", type=float, default=10.0, help="forecast every N s of record")
+    p.add_argument(
+        "--no-track",
+        action="store_true",
+        help="do not follow the aircraft's own equilibrium history (tyre slip, combined "
+        "sliding since it was placed); the light is then that of an aircraft just placed",
+    )
 
 
 def _surface(cfg, args, out: Path):
@@ -151,7 +157,14 @@ def advise_command(args: argparse.Namespace) -> int:
         refresh_s=args.refresh,
     )
     fs = record.sample_rate_hz if record is not None else args.rate
-    advisor = Advisor(surface, mru, com, fs, settings)
+    tracker = None
+    if not args.no_track:
+        from restraintopt.advisor.tracking import StateTracker
+        from restraintopt.equilibrium.model import EquilibriumModel
+
+        model = EquilibriumModel.from_configuration(cfg)
+        tracker = StateTracker(model, fs, cfg.motion_limits.combined_sliding_m)
+    advisor = Advisor(surface, mru, com, fs, settings, tracker=tracker)
     dash = None
     if serve_addr is not None:
         try:
@@ -210,6 +223,15 @@ def advise_command(args: argparse.Namespace) -> int:
         if rows:
             last = rows[-1]
             print(f"last advisory (t = {last['time_s']:.0f} s): {last['light']}: {last['reason']}")
+        if tracker is not None and tracker.state.steps:
+            ts = tracker.state
+            wheel, moved = ts.most_moved
+            print(
+                f"tracked ({ts.steps} steps, {ts.flagged} flagged): {wheel} moved "
+                f"{1000 * moved:.1f} mm since placed (combined sliding at "
+                f"{1000 * ts.limit_m:.0f} mm on two tyres: "
+                f"{'yes' if ts.combined_sliding else 'no'})"
+            )
         print(f"wrote {out / 'advisory.csv'}" + (f", {out / 'advisory.png'}" if rows else ""))
         if dash is not None and record is not None:
             print("replay done; dashboard stays up (Ctrl-C to stop)", flush=True)

@@ -12,7 +12,8 @@ the last minutes' trace and the forecast.
 The panel's elements carry ids and ``data-`` attributes for tests and scripts:
 ``#light[data-state]`` (go, caution, no-go, unknown), ``#reason``, ``#probability``,
 ``#probability-interval``, ``#rate``, ``#beta``, ``#confidence``, ``#time``,
-``#utilisation-<criterion>``, ``#point[data-ny][data-nz]``.
+``#utilisation-<criterion>``, ``#point[data-ny][data-nz]``, ``#moved`` (tyres moved since the
+aircraft was placed, where the advisor tracks its history).
 """
 
 from __future__ import annotations
@@ -77,6 +78,24 @@ def state(advisor: Advisor) -> dict:
             for a in timeline
         ],
         "samples": advisor.samples_seen,
+        "tracked": _tracked(advisor),
+    }
+
+
+def _tracked(advisor: Advisor) -> dict | None:
+    """The aircraft's own history (``advisor.tracking``), or None if not tracked."""
+    tr = advisor.tracker.state if advisor.tracker is not None else None
+    if tr is None:
+        return None
+    wheel, moved = tr.most_moved
+    return {
+        "steps": tr.steps,
+        "flagged": tr.flagged,
+        "mii_now": list(tr.mii_now),
+        "most_moved_tyre": wheel,
+        "moved_m": moved,
+        "combined_sliding": tr.combined_sliding,
+        "limit_m": tr.limit_m,
     }
 
 
@@ -199,7 +218,8 @@ def render_panel(advisor: Advisor) -> str:
         f"({html.escape(st['forecast_status'])})</td></tr>"
         f"{util_rows}"
         f'<tr><td>MRU samples</td><td id="samples">{st["samples"]}</td></tr>'
-        "</table></div></div>"
+        + _tracked_row(st["tracked"])
+        + "</table></div></div>"
         '<div class="row">'
         f"{_svg_section(advisor, st)}"
         "<div>"
@@ -302,3 +322,15 @@ class Dashboard:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+def _tracked_row(tracked: dict | None) -> str:
+    """The table row of the aircraft's own history (empty if not tracked)."""
+    if tracked is None:
+        return ""
+    text = (
+        f"{1000 * tracked['moved_m']:.0f} mm ({html.escape(tracked['most_moved_tyre'])}), "
+        f"limit {1000 * tracked['limit_m']:.0f} mm"
+        + ("; COMBINED SLIDING" if tracked["combined_sliding"] else "")
+    )
+    return f'<tr><td>tyres moved since placed</td><td id="moved">{text}</td></tr>'

@@ -21,13 +21,22 @@ confidence 1 (it is measured, not forecast).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from restraintopt.advisor.forecast import CriterionForecast, Forecast, probability_of_mii
 
-__all__ = ["GO", "CAUTION", "NO_GO", "UNKNOWN", "Light", "LightRules", "traffic_light"]
+__all__ = [
+    "GO",
+    "CAUTION",
+    "NO_GO",
+    "UNKNOWN",
+    "Light",
+    "LightRules",
+    "traffic_light",
+    "with_tracked_state",
+]
 
 GO, CAUTION, NO_GO, UNKNOWN = "go", "caution", "no-go", "unknown"
 ORDER = {GO: 0, CAUTION: 1, NO_GO: 2}
@@ -125,3 +134,38 @@ def traffic_light(
         fc.probability_interval,
         conf,
     )
+
+
+def with_tracked_state(light: Light, tracked) -> Light:
+    """The light for the aircraft as it stands (``advisor.tracking``): no-go where its
+    history shows combined sliding (two or more tyres moved the limit since placement,
+    MII 4) or an MII now; else the light unchanged. ``tracked``: a ``TrackedState`` or
+    None (not tracked)."""
+    if tracked is None or tracked.steps == 0:
+        return light
+    wheel, moved = tracked.most_moved
+    if tracked.combined_sliding:
+        what = (
+            "the aircraft has slid away since it was placed"
+            if tracked.slid_away
+            else f"{wheel} has moved {1000 * moved:.0f} mm since the aircraft was placed "
+            f"(limit {1000 * tracked.limit_m:.0f} mm on two tyres)"
+        )
+        return replace(
+            light,
+            state=NO_GO,
+            reason=f"combined sliding: {what}; re-secure; {light.reason}",
+            criterion="combined_sliding",
+            element=wheel,
+            confidence=1.0,
+        )
+    if tracked.mii_now:
+        return replace(
+            light,
+            state=NO_GO,
+            reason=f"MII now by the aircraft's history: {', '.join(tracked.mii_now)}; "
+            f"{light.reason}",
+            criterion=tracked.mii_now[0],
+            confidence=1.0,
+        )
+    return light

@@ -34,9 +34,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from restraintopt.advisor.forecast import Forecast, forecast
-from restraintopt.advisor.light import UNKNOWN, Light, LightRules, traffic_light
+from restraintopt.advisor.light import (
+    UNKNOWN,
+    Light,
+    LightRules,
+    traffic_light,
+    with_tracked_state,
+)
 from restraintopt.advisor.now import NowMargins, now_margins
 from restraintopt.advisor.surface import EnvelopeSurface
+from restraintopt.advisor.tracking import StateTracker, TrackedState
 from restraintopt.mru import MruTransfer
 from restraintopt.mru.samples import ACCELERATION, DISPLACEMENT, RATES, TIME
 
@@ -80,6 +87,7 @@ class Advisory:
     now: NowMargins | None
     forecast: Forecast | None
     light: Light
+    tracked: TrackedState | None = None
 
     def row(self, criteria: Iterable[str]) -> dict:
         """The CSV row (``docs/advisor.md`` lists the columns)."""
@@ -106,6 +114,15 @@ class Advisory:
             if self.forecast is not None and self.forecast.window is not None
             else math.nan,
             window=self.forecast.window_kind if self.forecast is not None else "",
+        )
+        tr = self.tracked
+        wheel, moved = tr.most_moved if tr is not None else ("", math.nan)
+        out.update(
+            tracked_mii_now=" ".join(tr.mii_now) if tr is not None else "",
+            tracked_most_moved_tyre=wheel,
+            tracked_moved_m=moved,
+            tracked_combined_sliding=tr.combined_sliding if tr is not None else "",
+            tracked_flagged_steps=tr.flagged if tr is not None else "",
             reason=lt.reason,
         )
         return out
@@ -119,6 +136,9 @@ class Advisor:
         mru_position, centre_of_mass: from the ship's centre of rotation, Table-1 axes, m.
         sample_rate_hz: the MRU's output rate.
         settings: exposure, windows, refresh, light rules.
+        tracker: follows the aircraft's own equilibrium history along the loads
+            (:mod:`restraintopt.advisor.tracking`), one block per refresh; None: not
+            tracked (the light is then that of an aircraft just placed).
         transfer_options: passed to :class:`MruTransfer` (``kinematics``, ...).
     """
 
@@ -129,6 +149,7 @@ class Advisor:
         centre_of_mass,
         sample_rate_hz: float,
         settings: AdvisorSettings = AdvisorSettings(),
+        tracker: StateTracker | None = None,
         **transfer_options,
     ) -> None:
         if settings.criterion not in surface.criteria:
@@ -154,6 +175,8 @@ class Advisor:
         self.lock = threading.Lock()
         self.samples_seen = 0
         self.last_wall = math.nan
+        self.tracker = tracker
+        self._untracked: list[tuple[float, np.ndarray]] = []
 
     # ------------------------------------------------------------------ per sample
     def add(self, sample: np.ndarray) -> NowMargins | None:
@@ -175,6 +198,8 @@ class Advisor:
         self._tbuf[i] = self._tbuf[i + self.n] = est.t
         self._pos = (i + 1) % self.n
         self._count += 1
+        if self.tracker is not None:
+            self._untracked.append((est.t, lf))
         now = now_margins(self.surface, lf, est.t)
         with self.lock:
             self.now = now
@@ -245,6 +270,7 @@ class Advisor:
         """Forecast and light now; one timeline row."""
         fc = self._forecast()
         now = self.now
+        tracked = self._track()
         if now is None:
             light = Light(UNKNOWN, "no load estimate yet")
         else:
@@ -255,11 +281,23 @@ class Advisor:
                 self.settings.rules,
                 criterion=self.settings.criterion,
             )
-        adv = Advisory(now.t if now is not None else math.nan, now, fc, light)
+            light = with_tracked_state(light, tracked)
+        adv = Advisory(now.t if now is not None else math.nan, now, fc, light, tracked)
         with self.lock:
             self.forecast, self.light = fc, light
             self.timeline.append(adv)
         return adv
+
+    def _track(self) -> TrackedState | None:
+        """The aircraft's history over the samples since the last refresh."""
+        if self.tracker is None:
+            return None
+        if self._untracked:
+            t = np.array([a for a, _ in self._untracked])
+            lf = np.array([b for _, b in self._untracked])
+            self._untracked = []
+            self.tracker.advance(t, lf)
+        return self.tracker.state
 
     def rows(self) -> list[dict]:
         return [a.row(self.surface.criteria) for a in self.timeline]

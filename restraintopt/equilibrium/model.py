@@ -12,6 +12,7 @@ from restraintopt.configuration import describe_wind
 from restraintopt.equilibrium.assembly import EquilibriumSystem
 from restraintopt.equilibrium.certificates import Certifier
 from restraintopt.equilibrium.fitting import fit_rest_tensions
+from restraintopt.equilibrium.outcome import Status
 from restraintopt.equilibrium.result import EquilibriumResult, HistoryResult, LoadSet
 from restraintopt.equilibrium.solver import HistorySolver, SolveOutcome, StaticSolver, Tolerances
 from restraintopt.restraints import Element, TyreContact, elements_for
@@ -229,13 +230,17 @@ class EquilibriumModel:
         mu: float | None = None,
         wind_force: np.ndarray | None = None,
         dt_s: float | None = None,
+        x0: np.ndarray | None = None,
+        history0: np.ndarray | None = None,
     ) -> HistoryResult:
         """Equilibria along a time history of load factors [nt, 3] (+ angular acc. [nt, 3]).
 
         ``mu`` and ``wind_force`` (N, ship axes, [3] or [nt, 3]) override the model's deck
         friction and wind without rebuilding anything (both are solve parameters).
         Every step gets a typed verdict (``HistoryResult.status``): verified, no
-        equilibrium (proven, with its kind), or flagged (missing data)."""
+        equilibrium (proven, with its kind), or flagged (missing data). ``x0``,
+        ``history0``: continue from a previous history's ``end_state`` (default: from
+        rest)."""
         mu = self.mu if mu is None else float(mu)
         lf = np.asarray(load_factors, float)
         aa = (
@@ -246,8 +251,10 @@ class EquilibriumModel:
         force = self.wind_force if wind_force is None else np.asarray(wind_force, float)
         wind = np.broadcast_to(force / self.aircraft.weight, lf.shape)
         loads = np.hstack([lf, aa, wind])
-        out = self.history_solver.solve(loads, mu)
+        out = self.history_solver.solve(loads, mu, x0=x0, history0=history0)
         nt = len(loads)
+        done = np.flatnonzero(out.status == Status.VERIFIED)
+        end = (out.x[done[-1]].copy(), out.history[-1].copy()) if done.size else None
         u, theta = self.system.airframe_displacement(out.x[:, :6])
         return HistoryResult(
             status=out.status,
@@ -270,6 +277,7 @@ class EquilibriumModel:
             ipopt_calls=out.ipopt_calls,
             lp_calls=out.lp_calls,
             dt_s=dt_s,
+            end_state=end,
         )
 
 

@@ -259,6 +259,9 @@ class HistoryResult:
         resolved: steps that needed a continuation by the static solver; ``restarts``,
             ``ipopt_calls``, ``lp_calls``: how the hard steps were handled.
         dt_s: the time step of the record, s (None if not given).
+        end_state: (unknowns, element history) of the last verified step, to continue
+            the history from (``solve_history(..., x0=, history0=)``); None if no step
+            verified.
     """
 
     status: np.ndarray
@@ -285,6 +288,7 @@ class HistoryResult:
     ipopt_calls: int = 0
     lp_calls: int = 0
     dt_s: float | None = None
+    end_state: tuple[np.ndarray, np.ndarray] | None = None
 
     def __len__(self) -> int:
         return len(self.status)
