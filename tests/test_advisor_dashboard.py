@@ -64,7 +64,7 @@ def test_dashboard_in_headless_chromium(tmp_path):
     assert 'id="point"' in dom and 'id="envelope"' in dom
     wheel, moved = tracker.state.most_moved
     assert tracker.state.steps > 2900 and tracker.state.flagged == 0
-    assert f"{1000 * moved:.0f} mm ({wheel}), limit 150 mm" in dom
+    assert f"{1000 * moved:.1f} mm ({wheel}), limit 150 mm" in dom
     import matplotlib.image as mpimg
 
     img = (mpimg.imread(shot)[..., :3] * 255).astype(int)

@@ -329,7 +329,7 @@ def _tracked_row(tracked: dict | None) -> str:
     if tracked is None:
         return ""
     text = (
-        f"{1000 * tracked['moved_m']:.0f} mm ({html.escape(tracked['most_moved_tyre'])}), "
+        f"{1000 * tracked['moved_m']:.1f} mm ({html.escape(tracked['most_moved_tyre'])}), "
         f"limit {1000 * tracked['limit_m']:.0f} mm"
         + ("; COMBINED SLIDING" if tracked["combined_sliding"] else "")
     )
