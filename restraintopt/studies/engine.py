@@ -401,7 +401,14 @@ def checkpoint_identity(plan: StudyPlan, index: dict[str, int]) -> dict[str, Any
     }
 
 
-def _jsonable(o):
+def plain_value(v):
+    """A numpy scalar as the Python number it holds; anything else as it is."""
+    return v.item() if isinstance(v, np.generic) else v
+
+
+def json_default(o):
+    """``json.dumps(default=...)`` for study data: paths as text, numpy arrays and
+    scalars as lists and numbers, anything else by its repr."""
     if isinstance(o, Path):
         return str(o)
     if isinstance(o, np.ndarray):

@@ -26,7 +26,13 @@ import xarray as xr
 from restraintopt.configuration import Configuration, describe_wind
 from restraintopt.io.sweep import StudyPlan
 from restraintopt.limits.products import garwood_interval
-from restraintopt.studies.engine import CRITERIA, UNRELIABLE_FLAGGED_FRACTION, resolve
+from restraintopt.studies.engine import (
+    CRITERIA,
+    UNRELIABLE_FLAGGED_FRACTION,
+    json_default,
+    plain_value,
+    resolve,
+)
 
 SUMMARY_FILE = "results.nc"
 STEPS_FILE = "steps.nc"
@@ -71,19 +77,9 @@ def file_sha256(path: Path) -> str:
     return h.hexdigest()
 
 
-def _plain(o):
-    if isinstance(o, Path):
-        return str(o)
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, np.generic):
-        return o.item()
-    return repr(o)
-
-
 def configuration_sha256(config: Configuration) -> str:
     """A hash of everything a configuration holds (aircraft, restraint, ship, ...)."""
-    text = json.dumps(asdict(config) | {"source": None}, default=_plain, sort_keys=True)
+    text = json.dumps(asdict(config) | {"source": None}, default=json_default, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()
 
 
@@ -150,7 +146,7 @@ def holds_for(plan: StudyPlan) -> dict[str, Any]:
     out["sea"] = f"{out['spectrum']}, {out['sea']}, {out['spreading']}"
     for axis in plan.axes:
         if axis.swept and axis.name not in ("speed_kn", "heading_deg"):
-            out.setdefault("swept", {})[axis.name] = [_plain_value(v) for v in axis.values]
+            out.setdefault("swept", {})[axis.name] = [plain_value(v) for v in axis.values]
     for name, key in (
         ("mass_kg", "mass_kg"),
         ("com_offset_m", "centre_of_mass_m"),
@@ -159,7 +155,7 @@ def holds_for(plan: StudyPlan) -> dict[str, Any]:
     ):
         axis = plan.axis(name)
         if axis is not None:
-            vals = ", ".join(str(_plain_value(v)) for v in axis.values)
+            vals = ", ".join(str(plain_value(v)) for v in axis.values)
             what = "swept" if axis.swept else "set by the study"
             out[key] = f"{what}: {vals}" + (" (offset)" if name == "com_offset_m" else "")
     for name in ("wind_speed_kn", "wind_direction_deg"):
@@ -169,10 +165,6 @@ def holds_for(plan: StudyPlan) -> dict[str, Any]:
                 ", ".join(f"{v:g}" for v in axis.values)
             )
     return out
-
-
-def _plain_value(v):
-    return v.item() if isinstance(v, np.generic) else v
 
 
 def provenance(plan: StudyPlan, command: str | None = None) -> dict[str, Any]:
@@ -201,7 +193,7 @@ def provenance(plan: StudyPlan, command: str | None = None) -> dict[str, Any]:
 def _axis_coords(plan: StudyPlan) -> dict[str, Any]:
     coords: dict[str, Any] = {}
     for axis in plan.axes:
-        values = [_plain_value(v) for v in axis.values]
+        values = [plain_value(v) for v in axis.values]
         if axis.swept:
             coords[axis.name] = (axis.name, values)
             for name, vals in axis.coords:
@@ -291,8 +283,8 @@ def summary_dataset(
     ds.attrs = {
         "title": f"restraintopt study {plan.name}: MII summary",
         "conventions": "docs/results.md",
-        "holds_for": json.dumps(holds_for(plan), default=_plain),
-        "provenance": json.dumps(provenance_info or provenance(plan), default=_plain),
+        "holds_for": json.dumps(holds_for(plan), default=json_default),
+        "provenance": json.dumps(provenance_info or provenance(plan), default=json_default),
         "interval_level": INTERVAL_LEVEL,
         "unreliable_flagged_fraction": UNRELIABLE_FLAGGED_FRACTION,
     }
@@ -314,7 +306,7 @@ def steps_dataset(plan: StudyPlan, results: Sequence[dict], summary: xr.Dataset)
         cond = dict(resolve(plan, index).coords)
         for k, rec in enumerate(r["records"]):
             for name in plan.dims:
-                cases[name].append(_plain_value(cond[name]))
+                cases[name].append(plain_value(cond[name]))
             cases["realisation"].append(k)
             if plan.ascending is not None:
                 cases["hs_m"].append(r["hs_m"])

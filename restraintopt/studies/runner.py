@@ -104,7 +104,7 @@ CHECKPOINTS = "checkpoints"
 
 def checkpoint_key(plan: StudyPlan, index: dict[str, int]) -> str:
     """The name of a condition's checkpoint: a hash of what its result depends on."""
-    text = json.dumps(checkpoint_identity(plan, index), default=engine._jsonable, sort_keys=True)
+    text = json.dumps(checkpoint_identity(plan, index), default=engine.json_default, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:24]
 
 
@@ -134,7 +134,7 @@ def save_checkpoint(path: Path, result: dict[str, Any]) -> None:
             arrays[key] = value
         else:
             meta[key] = value
-    arrays["meta"] = np.asarray(json.dumps(meta, default=engine._jsonable))
+    arrays["meta"] = np.asarray(json.dumps(meta, default=engine.json_default))
 
     def write(tmp: Path) -> None:
         with open(tmp, "wb") as f:
@@ -330,7 +330,7 @@ def run_plan(
     }
     _atomic_write(
         out_dir / "study.json",
-        lambda tmp: tmp.write_text(json.dumps(info, indent=2, default=engine._jsonable)),
+        lambda tmp: tmp.write_text(json.dumps(info, indent=2, default=engine.json_default)),
     )
     if figures and steps is not None:
         _figures(plan, finished, out_dir)
@@ -390,7 +390,7 @@ def csv_rows(plan: StudyPlan, results: Iterable[dict]) -> list[dict]:
     rows = []
     for index, r in zip(plan.conditions(), results, strict=True):
         cond = dict(engine.resolve(plan, index).coords)
-        row: dict[str, Any] = {d: _plain(cond[d]) for d in plan.dims}
+        row: dict[str, Any] = {d: engine.plain_value(cond[d]) for d in plan.dims}
         hours = float(r["verified_hours"])
         row.update(
             hs_m=float(r["hs_m"]),
@@ -425,10 +425,6 @@ def csv_rows(plan: StudyPlan, results: Iterable[dict]) -> list[dict]:
             row["limiting_hs_m"] = float(r["limiting_hs_m"][-1])
         rows.append(row)
     return rows
-
-
-def _plain(v):
-    return v.item() if isinstance(v, np.generic) else v
 
 
 def _format_table(rows: list[dict]) -> str:
