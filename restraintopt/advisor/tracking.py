@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from restraintopt.limits.mii import history_miis
+from restraintopt.limits.mii import history_miis, two_tyres_moved, verified_slip
 
 __all__ = ["StateTracker", "TrackedState"]
 
@@ -111,9 +111,9 @@ class StateTracker:
             return self.state
         x0, h0 = self._start if self._start is not None else (None, None)
         h = self.model.solve_history(lf, dt_s=self.dt_s, x0=x0, history0=h0)
-        verified = np.asarray(h.verified, bool)
-        slip = np.where(verified[:, None, None], np.nan_to_num(h.slip), 0.0)
-        total = slip.sum(axis=0) if self._moved is None else self._moved + slip.sum(axis=0)
+        total = verified_slip(h).sum(axis=0)
+        if self._moved is not None:
+            total = total + self._moved
         self._moved = total
         if h.end_state is not None:
             self._start = h.end_state
@@ -132,7 +132,7 @@ class StateTracker:
             mii_now,
             moved,
             slid,
-            slid or bool(np.sum(moved >= self.limit_m) >= 2),
+            slid or bool(two_tyres_moved(moved, self.limit_m)),
             self.limit_m,
             self.wheels,
         )

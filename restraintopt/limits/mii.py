@@ -157,10 +157,9 @@ def record_miis(
 ) -> MIIStates:
     """All criteria over a record, including the history-based ones (module docstring)."""
     mii = history_miis(history)
-    slip = np.where(history.verified[:, None, None], history.slip, 0.0)
     # net displacement of each patch from where the record started (scrub cancels)
-    moved = np.linalg.norm(np.cumsum(np.nan_to_num(slip), axis=0), axis=-1)  # [nt, nw], m
-    combined = np.sum(moved >= combined_sliding_m, axis=-1) >= 2
+    moved = np.linalg.norm(np.cumsum(verified_slip(history), axis=0), axis=-1)  # [nt, nw], m
+    combined = two_tyres_moved(moved, combined_sliding_m)
     states = dict(mii.states)
     states["combined_sliding"] = (combined & mii.known) | states["slide_away"]
     none = np.zeros(len(roll_rad), bool)
@@ -171,6 +170,18 @@ def record_miis(
         np.abs(pitch_rad) > np.deg2rad(pitch_limit_deg) if pitch_limit_deg is not None else none
     )
     return MIIStates(states, mii.known)
+
+
+def verified_slip(history: HistoryResult) -> np.ndarray:
+    """Patch slip increments of each step [nt, n_wheels, 2] (m), zero where the step did
+    not verify (a flagged or no-equilibrium step moves no patch it can account for)."""
+    return np.where(history.verified[:, None, None], np.nan_to_num(history.slip), 0.0)
+
+
+def two_tyres_moved(moved_m: np.ndarray, limit_m: float) -> np.ndarray:
+    """Combined sliding by displacement: two or more patches moved ``limit_m`` or more
+    (``moved_m``: [..., n_wheels] net displacements, m)."""
+    return np.sum(np.asarray(moved_m) >= limit_m, axis=-1) >= 2
 
 
 def count_events(state: np.ndarray, known: np.ndarray | None = None) -> int:
