@@ -32,11 +32,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from restraintopt.limits.mii import history_miis, two_tyres_moved, verified_slip
+from restraintopt.limits.optimisation.envelope import MII_OF
 
 __all__ = ["StateTracker", "TrackedState"]
 
-HISTORY_MIIS = ("toppling", "sliding", "aircraft_loads", "restraint_loads")
-"""The per-step criteria the tracker reports as "an MII now by the history"."""
+HISTORY_MIIS = MII_OF["combined"]
+"""The per-step criteria the tracker reports as "an MII now by the history": those the
+combined envelope stands for."""
 
 
 @dataclass(frozen=True)

@@ -37,12 +37,13 @@ load of the same side strains it less).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 from scipy.special import owens_t
 
 from restraintopt.advisor.surface import REST_LOAD
+from restraintopt.limits.optimisation.envelope import MII_OF
 from restraintopt.mru import MruNoise, blend_histories, mru_samples
 from restraintopt.sea import bretschneider, default_frequency_range, wave_components
 from restraintopt.ship import load_factors, ship_motion
@@ -158,7 +159,7 @@ def simulate_change(
     return _record(m, mru_position, centre_of_mass, fs, noise, noise_seed)
 
 
-ENVELOPE_MIIS = ("toppling", "sliding", "aircraft_loads", "restraint_loads")
+ENVELOPE_MIIS = MII_OF["combined"]
 """The record criteria the quasi-static envelope stands for (its "combined")."""
 
 
@@ -172,10 +173,7 @@ def mii_states(
     h = model.solve_history(load, angular_acceleration, dt_s=dt_s)
     states = record_miis(h, roll_rad, pitch_rad)
     known = np.asarray(states.known, bool)
-    mii = np.zeros(len(known), bool)
-    for c in criteria:
-        mii |= np.asarray(states[c], bool)
-    return mii & known, known
+    return states.any(criteria) & known, known
 
 
 def mii_event_times(model, record: SimulatedRecord, criteria=ENVELOPE_MIIS) -> np.ndarray:
@@ -337,7 +335,7 @@ def climate_calibration(
     rng = np.random.default_rng(seed)
     lo, hi = np.log(climate.hs_m[0]), np.log(climate.hs_m[1])
     n_w, n_e = int(round(window_s * fs)), int(round(exposure_s * fs))
-    cols = {k: [] for k in ("hs", "tp", "hd", "p", "pp", "rate", "rest", "cross", "bed")}
+    rows = []
     flagged = 0
     for i in range(n):
         hs = float(np.exp(rng.uniform(lo, hi)))
@@ -369,30 +367,22 @@ def climate_calibration(
             mii_all, _ = mii_states(model, rec.load, rec.angular_acceleration, roll, pitch, 1 / fs)
             bed = bool(mii_all[exp_].any())
         u = surface.utilisation(rec.load[exp_])[surface.index(criterion)]
-        for key, value in (
-            ("hs", hs),
-            ("tp", tp),
-            ("hd", hd),
-            ("p", fc.probability),
-            ("pp", fc.probability_point),
-            ("rate", fc.rate_per_hour),
-            ("rest", bool(mii.any())),
-            ("cross", bool(np.any(u >= 1.0))),
-            ("bed", bed),
-        ):
-            cols[key].append(value)
-    a = {k: np.asarray(v) for k, v in cols.items()}
+        rows.append(
+            {
+                "hs_m": hs,
+                "tp_s": tp,
+                "heading_deg": hd,
+                "probability": fc.probability,
+                "probability_point": fc.probability_point,
+                "rate_per_hour": fc.rate_per_hour,
+                "from_rest": bool(mii.any()),
+                "crossing": bool(np.any(u >= 1.0)),
+                "bedded_in": bed,
+            }
+        )
+    names = [f.name for f in fields(CalibrationSet) if f.name != "flagged_steps"]
     return CalibrationSet(
-        a["hs"],
-        a["tp"],
-        a["hd"],
-        a["p"],
-        a["pp"],
-        a["rate"],
-        a["rest"],
-        a["cross"],
-        a["bed"],
-        flagged,
+        **{k: np.asarray([r[k] for r in rows]) for k in names}, flagged_steps=flagged
     )
 
 
