@@ -150,10 +150,20 @@ def mii_state(result, miis: Sequence[str]) -> tuple[str, bool | None]:
     if result.status is Status.NO_EQUILIBRIUM:
         return result.outcome.describe(), True
     found = equilibrium_miis(result)
-    hit = [k for k in miis if found.get(k)]
     others = [k for k, v in found.items() if v]
     text = "verified; MII: " + (", ".join(others) if others else "none")
-    return text, bool(hit)
+    return text, bool(binding_of(result, miis))
+
+
+def binding_of(result, miis: Sequence[str]) -> str:
+    """What ends the MII-free set at a result: "existence" where there is no equilibrium,
+    else the first of ``miis`` it shows ("" for none, or a flagged result)."""
+    if result.status is Status.NO_EQUILIBRIUM:
+        return "existence"
+    if result.status is Status.FLAGGED:
+        return ""
+    found = equilibrium_miis(result)
+    return next((k for k in miis if found.get(k)), "")
 
 
 @dataclass
@@ -164,6 +174,7 @@ class Check:
     inside: str
     outside: str
     detail: str
+    binding: str = ""  # what the outside solve shows ("existence": no equilibrium)
 
 
 def check_boundary(
@@ -199,7 +210,7 @@ def check_boundary(
             text_out,
             f"outside (t = {t + step:.6g}) shows no {envelope_name} MII: {text_out}",
         )
-    return Check("verified", text_in, text_out, "")
+    return Check("verified", text_in, text_out, "", binding_of(outside, miis))
 
 
 def bisect_ray(
@@ -275,11 +286,7 @@ def bisection_fallback(
     )
     if chk.status == "flagged":
         return None
-    if not reached:
-        return t, chk, "not reached"
-    shown = [k for k in MII_OF[envelope_name] if k in chk.outside.split("MII:")[-1]]
-    binding = shown[0] if shown and chk.outside.startswith("verified") else "existence"
-    return t, chk, binding
+    return t, chk, chk.binding if reached else "not reached"
 
 
 # ------------------------------------------------------------------ envelope
