@@ -38,7 +38,7 @@ from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 from typing import Any
 
-from restraintopt.errors import InputError, InputWarning
+from restraintopt.errors import InputError, InputWarning, output_directory
 
 PROG = "restraintopt"
 INTERRUPTED = 130
@@ -292,16 +292,10 @@ def _run(
     from restraintopt.io import load_plan
 
     plan = load_plan(study_file)
-    out_dir = Path(out) if out is not None else Path("runs") / plan.name
-    key = "--out" if out is not None else "STUDY"
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as err:
-        raise InputError(
-            None,
-            key,
-            f"expected a directory that can be written, got {str(out_dir)!r} ({err.strerror})",
-        ) from None
+    out_dir = output_directory(
+        Path(out) if out is not None else Path("runs") / plan.name,
+        "--out" if out is not None else "STUDY",
+    )
     from restraintopt.studies import CHECKPOINTS, run_plan  # lazily: heavy
 
     earlier = out_dir / CHECKPOINTS
@@ -487,17 +481,6 @@ def _add_optimisation_parsers(sub) -> None:
     p.add_argument("--out", default=".", metavar="DIR", help="output directory (default .)")
 
 
-def _out_dir(out: str) -> Path:
-    path = Path(out)
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-    except OSError as err:
-        raise InputError(
-            None, "--out", f"a directory that can be written, got {out!r} ({err.strerror})"
-        ) from None
-    return path
-
-
 def _criteria(args) -> tuple[str, ...]:
     from restraintopt.limits.optimisation import ENVELOPES
 
@@ -572,7 +555,7 @@ def _envelope_cmd(args) -> int:
     from restraintopt.plots.envelope import envelope_plot, envelope_surface
 
     config = load(args.config)
-    out = _out_dir(args.out)
+    out = output_directory(args.out)
     ds = envelope(
         config,
         plane=None if args.sphere else args.plane,
@@ -605,7 +588,7 @@ def _worst_case_cmd(args) -> int:
     from restraintopt import load, worst_case
 
     config = load(args.config)
-    out = _out_dir(args.out)
+    out = output_directory(args.out)
     crit = _criteria(args)
     if args.sea is not None:
         ds = worst_case(config, sea=_sea(args.sea), criteria=crit)
@@ -655,7 +638,7 @@ def _minimum_restraint_cmd(args) -> int:
     from restraintopt.limits.optimisation.files import write_configuration
 
     config = load(args.config)
-    out = _out_dir(args.out)
+    out = output_directory(args.out)
     design = _design_set_of(args)
     if args.sea is not None:
         from restraintopt.api import _rao
@@ -710,7 +693,7 @@ def _layout_cmd(args) -> int:
     from restraintopt.plots.envelope import deck_plan
 
     config = load(args.config)
-    out = _out_dir(args.out)
+    out = output_directory(args.out)
     g = args.grid
     try:
         x_lo, x_hi = (float(v) for v in g["x"].split(":"))

@@ -40,3 +40,18 @@ class InputWarning(UserWarning):
         self.key = key
         self.text = text
         super().__init__(_message(self.source, key, text))
+
+
+def output_directory(out: str | Path, key: str = "--out") -> Path:
+    """The output directory ``out``, made if need be; one :class:`InputError` naming
+    ``key`` where it cannot be made or written."""
+    path = Path(out)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise InputError(
+            None,
+            key,
+            f"expected a directory that can be written, got {str(out)!r} ({err.strerror})",
+        ) from None
+    return path

@@ -76,6 +76,26 @@ def test_missing_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> Non
     assert main(["solve", str(tmp_path / "absent.yaml"), "--load", "0,0,1"]) == 2
 
 
+def test_an_out_that_is_a_file_is_one_line_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``--out`` naming an existing file: the same one-line message from every command
+    that writes a directory (one rule, ``errors.output_directory``)."""
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a directory")
+    config = ROOT / "models/configurations/free-standing.yaml"
+    sample = ROOT / "models/mru/sample-dtmb5415-ss5-to-ss6-beam.csv"
+    for argv in (
+        ["run", str(GOOD[4]), "--no-progress"],
+        ["envelope", str(config), "--plane", "ny-nz"],
+        ["advise", str(config), "--mru", str(sample)],
+    ):
+        assert main([*argv, "--out", str(blocker)]) == 2, argv
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1, err
+        assert f"--out: expected a directory that can be written, got {str(blocker)!r}" in err
+
+
 def test_subprocess_exit_codes_and_no_traceback(tmp_path: Path) -> None:
     cmd = [sys.executable, "-m", "restraintopt.cli", "check"]
     good = subprocess.run([*cmd, str(GOOD[4])], capture_output=True, text=True, cwd=ROOT)

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from restraintopt.errors import InputError
+from restraintopt.errors import InputError, output_directory
 
 __all__ = ["add_parser", "advise_command", "parse_duration"]
 
@@ -141,13 +141,7 @@ def advise_command(args: argparse.Namespace) -> int:
     record = read_mru_csv(args.mru) if args.mru else None
     live_addr = _address(args.listen, "--listen") if args.listen else None
     serve_addr = _address(args.serve, "--serve") if args.serve else None
-    out = Path(args.out or f"advise-{cfg.name}")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as err:
-        raise InputError(
-            None, "--out", f"a writable directory, got {out} ({err.strerror})"
-        ) from None
+    out = output_directory(args.out or f"advise-{cfg.name}")
     surface = _surface(cfg, args, out)
     settings = AdvisorSettings(
         exposure_s=exposure,
